@@ -11,14 +11,13 @@ fn benches(c: &mut Criterion) {
     let s = steerage::ship::load("kvlcc2-l7", None, &[]).unwrap();
     let (model, app) = build(&s.file).unwrap();
     let mut y = model.straight(1.0, 11.0);
-    y[4] = -0.1;
-    y[5] = 0.05;
-    y[6] = 0.3;
+    use steerage::model::dynamics::{IDELTA, IR, IV};
+    (y[IV], y[IR], y[IDELTA]) = (-0.1, 0.05, 0.3);
     c.bench_function("rhs", |b| {
         let mut dy = [0.0; steerage::model::dynamics::N_STATE];
         b.iter(|| {
             model.rhs(black_box(&y), &Controls::default(), &mut dy);
-            black_box(dy[5])
+            black_box(dy[IR])
         });
     });
     let quiet = RunOptions { record: false, ..RunOptions::default() };

@@ -30,7 +30,7 @@ fn rhs_and_stepper_do_not_allocate() {
     let (model, _) = steerage::model::build::build(&s.file).unwrap();
     let c = steerage::model::Controls { delta_rate: 0.2, ..Default::default() };
     let mut y = model.straight(1.1725, 11.786);
-    y[6] = 0.3;
+    y[steerage::model::dynamics::IDELTA] = 0.3;
     let mut stepper = steerage::integrate::Dopri5::<N>::new(1e-7, [1e-7; N], 5.0, 0.05);
     let mut t = 0.0;
     let before = ALLOCS.load(Ordering::SeqCst);

@@ -250,7 +250,7 @@ fn kvlcc2_full_scale_stop() {
     let n = &run.series.rps;
     assert!(n.first().unwrap() > &0.0 && n.iter().any(|x| *x < 0.0));
     assert!(run.series.u_m_s.iter().chain(&run.series.x_m).all(|v| v.is_finite()));
-    assert!(run.final_state[3].abs() < 1e-6 * app.speed, "ends at u = 0");
+    assert!(run.final_state[steerage::model::dynamics::IU].abs() < 1e-6 * app.speed, "ends at u = 0");
     // converged: halving the tolerance, and a tight reference, change the track reach and
     // the lateral deviation (the astern side force turns the ship) by < 1e-4 L
     let ld = m.get(Metric::LateralDeviationSignedL).unwrap();

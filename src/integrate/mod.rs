@@ -270,24 +270,26 @@ impl<const N: usize> Dopri5<N> {
                 yt[i] = y[i] + h * A21 * k1[i];
             }
             f(t0 + C2 * h, &yt, &mut k2);
+            // each stage adds its newest slope last, as (h a_ij) k_j: the next evaluation then
+            // waits on one multiplication and one addition, not a whole sum
             for i in 0..N {
-                yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+                yt[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
             }
             f(t0 + C3 * h, &yt, &mut k3);
             for i in 0..N {
-                yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+                yt[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
             }
             f(t0 + C4 * h, &yt, &mut k4);
             for i in 0..N {
-                yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+                yt[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
             }
             f(t0 + C5 * h, &yt, &mut k5);
             for i in 0..N {
-                yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                yt[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i])) + (h * A65) * k5[i];
             }
             f(t0 + h, &yt, &mut k6);
             for i in 0..N {
-                y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                y_new[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i])) + (h * A76) * k6[i];
             }
             f(t0 + h, &y_new, &mut k7);
             self.evals += 6;
@@ -308,7 +310,9 @@ impl<const N: usize> Dopri5<N> {
                 rejected_last = true;
                 continue;
             }
-            let fac = (0.9 * err2.powf(-0.1)).clamp(0.2, if rejected_last { 1.0 } else { 10.0 });
+            // (err²)^−1/10 as exp(−ln(err²)/10): the C library's pow takes longer than its log
+            // and exp together, and the next step waits on it
+            let fac = (0.9 * (-0.1 * err2.ln()).exp()).clamp(0.2, if rejected_last { 1.0 } else { 10.0 });
             if err2 > 1.0 {
                 self.h = h * fac.min(1.0);
                 rejected_last = true;

@@ -26,15 +26,17 @@ use super::wind::{TrueWind, Wind};
 
 /// Length of the state vector.
 pub const N_STATE: usize = 12;
-/// State vector: x0 (north, m), y0 (east, m), ψ (rad), u, v_m (m/s), r (rad/s),
+/// State vector: x0 (north, m), y0 (east, m), u, v_m (m/s), ψ (rad), r (rad/s),
 /// δ (rad, + starboard), n (rps), s (distance run along the track, m), p (roll rate, rad/s),
-/// φ (heel, rad, + starboard down), ∫Δψ dt (the autopilot's integral, rad·s).
+/// φ (heel, rad, + starboard down), ∫Δψ dt (the autopilot's integral, rad·s). u and v_m share
+/// an aligned pair: the integrator's paired stores of a stage forward straight into the
+/// right-hand side's paired read of them (physics.md §1.4).
 pub type State = [f64; N_STATE];
 pub const IX: usize = 0;
 pub const IY: usize = 1;
-pub const IPSI: usize = 2;
-pub const IU: usize = 3;
-pub const IV: usize = 4;
+pub const IU: usize = 2;
+pub const IV: usize = 3;
+pub const IPSI: usize = 4;
 pub const IR: usize = 5;
 pub const IDELTA: usize = 6;
 pub const IN: usize = 7;
@@ -302,7 +304,7 @@ impl Model {
     /// [`Model::forces_in`], with the shaft torque only when `torque` (the right-hand side of
     /// a constant-rps ship does not need it, and skips the torque series).
     #[inline]
-    fn forces_with(&self, y: &State, tw: &TrueWind, torque: bool, k: Kinematics, helm: Option<Helm>) -> Forces {
+    fn forces_with(&self, y: &State, tw: &TrueWind, torque: bool, k: Kinematics, helm: Option<&Helm>) -> Forces {
         let (u, v, r, delta, n, phi) = (y[IU], y[IV], y[IR], y[IDELTA], y[IN], y[IPHI]);
         let Kinematics { u2, speed, beta, sin_beta, r_dash } = k;
         let mut hull = if speed > 0.0 {
@@ -341,15 +343,19 @@ impl Model {
         }
 
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
+        let moving;
         let helm = match helm {
             Some(h) if h.delta == delta => h,
-            _ => Helm::new(delta),
+            _ => {
+                moving = Helm::new(delta);
+                &moving
+            }
         };
         let mut rud = (0.0, 0.0, 0.0);
         let mut k_r = 0.0;
         for rd in &self.rudders {
             let behind = rd.behind.and_then(|i| self.propellers.get(i).map(|p| (p, &flows[i])));
-            let RudderForces { x, y, n, .. } = rd.forces_at(&motion, &helm, behind);
+            let RudderForces { x, y, n, .. } = rd.forces_at(&motion, helm, behind);
             rud.0 += x;
             rud.1 += y;
             rud.2 += n;
@@ -391,32 +397,88 @@ impl Model {
         }
     }
 
-    /// The right-hand side ẏ = f(y, controls): a pure function, no allocation
-    /// (physics.md section 10).
+    /// The common configuration, in which [`Model::single_screw_forces`] gives the force sum:
+    /// one propeller with one rudder behind it, no appendage, roll, wind or cross-flow term,
+    /// and a shaft at constant rps (or on a telegraph ramp).
     #[inline]
-    pub fn rhs(&self, y: &State, c: &Controls, dy: &mut State) {
+    fn is_single_screw(&self, c: &Controls) -> bool {
+        self.propellers.len() == 1
+            && self.rudders.len() == 1
+            && self.rudders[0].behind == Some(0)
+            && self.appendages.is_empty()
+            && self.wind.is_none()
+            && self.roll.is_none()
+            && self.crossflow.is_none()
+            && self.beyond_range.is_none()
+            && (self.engine.is_constant_rps() || c.telegraph)
+    }
+
+    /// X, Y, N of [`Model::forces_with`] for the configuration of [`Model::is_single_screw`],
+    /// with U > 0: the same terms from the same functions in the same order (so the same
+    /// numbers to the bit, `tests::the_single_screw_sum_is_the_general_one`), without the
+    /// general sum's loops, empty terms and component record.
+    #[inline]
+    fn single_screw_forces(&self, y: &State, k: Kinematics, helm: Option<&Helm>) -> (f64, f64, f64) {
+        let (u, r, delta, n) = (y[IU], y[IR], y[IDELTA], y[IN]);
+        let Kinematics { u2, speed, beta, sin_beta, r_dash } = k;
+        let hull = self.hull.forces_at(self.rho, self.l, self.d, u2, -sin_beta, r_dash, y[IPHI]);
+        let p = &self.propellers[0];
+        let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, false);
+        let moving;
+        let helm = match helm {
+            Some(h) if h.delta == delta => h,
+            _ => {
+                moving = Helm::new(delta);
+                &moving
+            }
+        };
+        let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
+        let rud = self.rudders[0].forces_at(&motion, helm, Some((p, &f)));
+        (hull.0 + f.thrust + rud.x, hull.1 + f.side + rud.y, hull.2 + (p.x * f.side - p.y * f.thrust) + rud.n)
+    }
+
+    /// The equations of motion of the horizontal plane (physics.md section 2): ẋ, ẏ, ψ̇, u̇,
+    /// v̇_m, ṙ and ṡ from the force sum X, Y, N.
+    #[inline]
+    fn plane_motion(&self, y: &State, (fx, fy, fn_): (f64, f64, f64), speed: f64, dy: &mut State) {
         let (psi, u, v, r) = (y[IPSI], y[IU], y[IV], y[IR]);
-        let k = Kinematics::of(y, self.l);
-        let f = self.forces_with(y, &c.wind, !self.engine.is_constant_rps() && !c.telegraph, k, c.helm);
-        let (fx, fy, fn_) = f.total;
         let m = self.mass;
-        let u_dot = (fx + (m + self.m_y) * v * r + self.x_g * m * r * r) * self.surge_inv;
+        // the force last: it is the term the others wait for
+        let u_dot = (fx + ((m + self.m_y) * v * r + self.x_g * m * r * r)) * self.surge_inv;
         let rhs2 = Vector2::new(fy - (m + self.m_x) * u * r, fn_ - self.x_g * m * u * r);
         let vr = self.sway_yaw_inv * rhs2;
-        let (s, c_psi) = psi.sin_cos();
+        // the libm crate's sincos: inlined, and the same on every platform (the C library's
+        // differs by version and processor)
+        let (s, c_psi) = libm::sincos(psi);
         dy[IX] = u * c_psi - v * s;
         dy[IY] = u * s + v * c_psi;
         dy[IPSI] = r;
         dy[IU] = u_dot;
         dy[IV] = vr[0];
         dy[IR] = vr[1];
+        dy[IS] = speed;
+    }
+
+    /// The right-hand side ẏ = f(y, controls): a pure function, no allocation
+    /// (physics.md section 10).
+    #[inline]
+    pub fn rhs(&self, y: &State, c: &Controls, dy: &mut State) {
+        let k = Kinematics::of(y, self.l);
+        if k.speed > 0.0 && self.is_single_screw(c) {
+            self.plane_motion(y, self.single_screw_forces(y, k, c.helm.as_ref()), k.speed, dy);
+            dy[IDELTA] = c.delta_rate;
+            dy[IN] = c.n_rate;
+            (dy[IP], dy[IPHI], dy[IINT]) = (0.0, 0.0, 0.0);
+            return;
+        }
+        let f = self.forces_with(y, &c.wind, !self.engine.is_constant_rps() && !c.telegraph, k, c.helm.as_ref());
+        self.plane_motion(y, f.total, k.speed, dy);
         dy[IDELTA] = c.delta_rate;
         dy[IN] = if self.engine.is_constant_rps() || c.telegraph {
             c.n_rate
         } else {
             self.engine.n_dot(&c.engine, y[IN], f.shaft_torque)
         };
-        dy[IS] = k.speed;
         match &self.roll {
             Some(rl) => {
                 let k = rl.hull_moment(y[IP], y[IPHI], f.hull.1) + f.roll_rudder + f.roll_wind;
@@ -448,7 +510,7 @@ impl Model {
     /// tolerance: lengths by L, speeds by U0, rates by U0/L, angles by 1 rad, n by n0.
     pub fn state_scale(&self, u0: f64, n0: f64) -> State {
         let l = self.l;
-        [l, l, 1.0, u0, u0, u0 / l, 1.0, n0.abs().max(1e-3), l, u0 / l, 1.0, l / u0]
+        [l, l, u0, u0, 1.0, u0 / l, 1.0, n0.abs().max(1e-3), l, u0 / l, 1.0, l / u0]
     }
 
     /// Straight-run state at surge speed `u` and rps `n`.
@@ -586,6 +648,61 @@ fn illinois(g: &impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The single-screw sum is the general one to the bit: on every bundled ship and loading
+    /// condition it applies to (and on every ship with its propellers and rudders cut to the
+    /// first of each), at states ahead, astern, at large drift and yaw, with the shaft ahead,
+    /// stopped and astern, the helm moving and holding, the right-hand side equals the general
+    /// force sum's.
+    #[test]
+    fn the_single_screw_sum_is_the_general_one() {
+        let mut compared = 0;
+        for (id, _) in crate::ship::bundled::ALL {
+            for s in crate::ship::load_all_conditions(id, &[]).unwrap() {
+                let (full, a) = super::super::build::build(&s.file).unwrap();
+                let mut cut = full.clone();
+                cut.propellers.truncate(1);
+                cut.rudders.truncate(1);
+                cut.rudders[0].behind = Some(0);
+                cut.appendages.clear();
+                (cut.roll, cut.wind, cut.crossflow, cut.beyond_range) = (None, None, None, None);
+                cut.engine = Engine::ConstantRps;
+                let n0 = a.equilibrium_rps.unwrap_or(1.0);
+                for m in [&full, &cut] {
+                    let c = Controls::default();
+                    if !m.is_single_screw(&c) {
+                        continue;
+                    }
+                    let l_u = m.l / a.speed;
+                    for (i, &(u, v, r)) in
+                        [(1.0, 0.0, 0.0), (0.8, -0.3, 0.5), (0.4, 0.35, -0.9), (-0.3, 0.1, 0.2), (0.05, -0.6, 1.5)]
+                            .iter()
+                            .enumerate()
+                    {
+                        for n in [n0, 0.3 * n0, 0.0, -0.7 * n0] {
+                            for delta in [0.0f64, 0.6, -0.35] {
+                                let mut y = m.straight(u * a.speed, n);
+                                (y[IV], y[IR], y[IDELTA], y[IPSI]) = (v * a.speed, r / l_u, delta, 0.7 * i as f64);
+                                for helm in [None, Some(Helm::new(delta)), Some(Helm::new(delta + 0.1))] {
+                                    let c = Controls { delta_rate: 0.05, n_rate: -0.1, helm, ..Controls::default() };
+                                    let mut fast = [0.0; N_STATE];
+                                    m.rhs(&y, &c, &mut fast);
+                                    let k = Kinematics::of(&y, m.l);
+                                    let f = m.forces_with(&y, &c.wind, false, k, c.helm.as_ref());
+                                    let mut general = [0.0; N_STATE];
+                                    m.plane_motion(&y, f.total, k.speed, &mut general);
+                                    (general[IDELTA], general[IN]) = (c.delta_rate, c.n_rate);
+                                    assert_eq!(fast, general, "{id} {:?} at {y:?}", s.condition);
+                                    compared += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 3000, "{compared} states compared");
+    }
 
     /// The equilibrium rps is exactly what plain bisection on the same bracket gives, for
     /// every bundled ship and loading condition at three speeds.

@@ -99,8 +99,13 @@ impl PropellerFlow {
     /// eq. 40 and Hooft & Nienhuis (1994) eq. 9.12, written without J).
     #[inline]
     pub fn jet_speed(&self) -> f64 {
-        // 8/π folded into one constant: a multiplication, not a division, on the chain to the rudder force
-        (self.u_p * self.u_p + self.kt_n2d2.max(0.0) * (8.0 / std::f64::consts::PI)).sqrt()
+        self.jet_speed_sq().sqrt()
+    }
+
+    /// The square of [`PropellerFlow::jet_speed`], u_P² + 8K_T n²D²/π (8/π one constant).
+    #[inline]
+    pub fn jet_speed_sq(&self) -> f64 {
+        self.u_p * self.u_p + self.kt_n2d2.max(0.0) * (8.0 / std::f64::consts::PI)
     }
 }
 
@@ -112,7 +117,9 @@ impl Propeller {
         match self.wake {
             Wake::Mmg2015 { c1, c2_plus, c2_minus } => {
                 let c2 = if beta_p > 0.0 { c2_plus } else { c2_minus };
-                (1.0 - self.w_p0) * (1.0 + (1.0 - (-c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+                // (1 − w_P0) C_2 − (1 − w_P0)(C_2 − 1) e^{−C_1|β_P|}: two operations after the exp
+                let omw0 = 1.0 - self.w_p0;
+                omw0 * c2 - omw0 * (c2 - 1.0) * (-c1 * beta_p.abs()).exp()
             }
             Wake::Inoue1981 => 1.0 - self.w_p0 * (-4.0 * beta_p * beta_p).exp(),
             Wake::SonNomoto1981 { tau } => (1.0 - self.w_p0 + tau * v_p * v_p).min(1.0),

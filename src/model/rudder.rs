@@ -228,9 +228,16 @@ impl Rudder {
                         let sq = if let Inflow::SonNomoto1981 { .. } = self.inflow {
                             epsilon * epsilon * (u_p * u_p + kappa * pf.kt_n2d2.max(0.0) * (8.0 / std::f64::consts::PI))
                         } else {
+                            // ε²[η a² + (1 − η) u_P²], a = u_P + κ(J − u_P), J the jet speed,
+                            // expanded in J: its square J² has no root, so the root is the
+                            // last step but one (A + B J)
                             let eta = (p.diameter / self.span).min(1.0);
-                            let a = u_p + kappa * (pf.jet_speed() - u_p);
-                            epsilon * epsilon * (eta * a * a + (1.0 - eta) * u_p * u_p)
+                            let (jet2, up2) = (pf.jet_speed_sq(), u_p * u_p);
+                            let e2 = epsilon * epsilon;
+                            let k1 = 1.0 - kappa;
+                            let a0 = e2 * (eta * (k1 * k1 * up2 + kappa * kappa * jet2) + (1.0 - eta) * up2);
+                            let b0 = e2 * (2.0 * eta * kappa * k1) * u_p;
+                            a0 + b0 * jet2.sqrt()
                         };
                         (sq.sqrt() * u_p.signum(), sq)
                     }
@@ -277,10 +284,13 @@ impl Rudder {
                 (u_r2, u_r2 * (delta - gamma * beta_r).sin())
             }
         };
-        let f_n = 0.5 * m.rho * self.area * self.f_alpha * u_r2_sin_alpha;
-        let x = -(1.0 - self.t_r) * f_n * sd;
-        let y = -(1.0 + self.a_h) * f_n * cd;
-        let n = -(self.x + self.a_h * self.x_h) * f_n * cd - self.y * x;
+        // F_N = q U_R² sin α_R, q = ½ρA_R f_α; each force is U_R² sin α_R times its own factor
+        // (known before the flow is), one multiplication after the flow
+        let q = 0.5 * m.rho * self.area * self.f_alpha;
+        let f_n = q * u_r2_sin_alpha;
+        let (cx, cy) = (-(1.0 - self.t_r) * q * sd, -(1.0 + self.a_h) * q * cd);
+        let cn = -(self.x + self.a_h * self.x_h) * q * cd - self.y * cx;
+        let (x, y, n) = (cx * u_r2_sin_alpha, cy * u_r2_sin_alpha, cn * u_r2_sin_alpha);
         let u_r = u_r2.sqrt();
         RudderForces { x, y, n, f_n, sin_alpha: if u_r2 > 0.0 { u_r2_sin_alpha / u_r2 } else { 0.0 }, u_r }
     }
