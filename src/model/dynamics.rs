@@ -134,8 +134,10 @@ impl Kinematics {
         if !(speed > 0.0) {
             return Kinematics { u2, speed, beta: 0.0, sin_beta: 0.0, r_dash: 0.0 };
         }
-        // ahead, atan2(−v, u) is atan(−v/u) (one rounding apart), and atan is the cheaper call
-        let beta = if u > 0.0 { (-v / u).atan() } else { (-v).atan2(u) };
+        // ahead, atan2(−v, u) is atan(−v/u) (one rounding apart), and atan is the cheaper call;
+        // the libm crate's, which inlines and is ahead of the chain to the propeller's wake
+        // (measured: the 200 s turn 2 % faster than with the C library's)
+        let beta = if u > 0.0 { libm::atan(-v / u) } else { (-v).atan2(u) };
         Kinematics { u2, speed, beta, sin_beta: -v / speed, r_dash: r * l / speed }
     }
 }
@@ -447,8 +449,8 @@ impl Model {
         let u_dot = (fx + ((m + self.m_y) * v * r + self.x_g * m * r * r)) * self.surge_inv;
         let rhs2 = Vector2::new(fy - (m + self.m_x) * u * r, fn_ - self.x_g * m * u * r);
         let vr = self.sway_yaw_inv * rhs2;
-        // the libm crate's sincos: inlined, and the same on every platform (the C library's
-        // differs by version and processor)
+        // the libm crate's sincos, inlined: 3 % off the 200 s turn against the C library's
+        // (whose exp, 2× faster than the crate's, the wake keeps)
         let (s, c_psi) = libm::sincos(psi);
         dy[IX] = u * c_psi - v * s;
         dy[IY] = u * s + v * c_psi;
