@@ -400,32 +400,38 @@ impl Model {
     }
 
     /// The common configuration, in which [`Model::single_screw_forces`] gives the force sum:
-    /// one propeller with one rudder behind it, no appendage, roll, wind or cross-flow term,
-    /// and a shaft at constant rps (or on a telegraph ramp).
+    /// one propeller with one rudder behind it, no appendage, roll or cross-flow term (13 of the
+    /// 16 bundled ships; not the two twin screws, nor ship-d, which heels).
     #[inline]
-    fn is_single_screw(&self, c: &Controls) -> bool {
+    fn is_single_screw(&self) -> bool {
         self.propellers.len() == 1
             && self.rudders.len() == 1
             && self.rudders[0].behind == Some(0)
             && self.appendages.is_empty()
-            && self.wind.is_none()
             && self.roll.is_none()
             && self.crossflow.is_none()
             && self.beyond_range.is_none()
-            && (self.engine.is_constant_rps() || c.telegraph)
     }
 
     /// X, Y, N of [`Model::forces_with`] for the configuration of [`Model::is_single_screw`],
-    /// with U > 0: the same terms from the same functions in the same order (so the same
-    /// numbers to the bit, `tests::the_single_screw_sum_is_the_general_one`), without the
-    /// general sum's loops, empty terms and component record.
+    /// with U > 0, and the shaft torque when `torque`: the same terms from the same functions
+    /// in the same order (so the same numbers to the bit,
+    /// `tests::the_single_screw_sum_is_the_general_one`), without the general sum's loops,
+    /// empty terms and component record.
     #[inline]
-    fn single_screw_forces(&self, y: &State, k: Kinematics, helm: Option<&Helm>) -> (f64, f64, f64) {
-        let (u, r, delta, n) = (y[IU], y[IR], y[IDELTA], y[IN]);
+    fn single_screw_forces(
+        &self,
+        y: &State,
+        tw: &TrueWind,
+        torque: bool,
+        k: Kinematics,
+        helm: Option<&Helm>,
+    ) -> ((f64, f64, f64), f64) {
+        let (u, v, r, delta, n) = (y[IU], y[IV], y[IR], y[IDELTA], y[IN]);
         let Kinematics { u2, speed, beta, sin_beta, r_dash } = k;
         let hull = self.hull.forces_at(self.rho, self.l, self.d, u2, -sin_beta, r_dash, y[IPHI]);
         let p = &self.propellers[0];
-        let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, false);
+        let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, torque);
         let moving;
         let helm = match helm {
             Some(h) if h.delta == delta => h,
@@ -436,7 +442,16 @@ impl Model {
         };
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
         let rud = self.rudders[0].forces_at(&motion, helm, Some((p, &f)));
-        (hull.0 + f.thrust + rud.x, hull.1 + f.side + rud.y, hull.2 + (p.x * f.side - p.y * f.thrust) + rud.n)
+        let wind = match &self.wind {
+            Some(w) => w.forces(tw, y[IPSI], u, v),
+            None => (0.0, 0.0, 0.0),
+        };
+        let total = (
+            hull.0 + f.thrust + rud.x + wind.0,
+            hull.1 + f.side + rud.y + wind.1,
+            hull.2 + (p.x * f.side - p.y * f.thrust) + rud.n + wind.2,
+        );
+        (total, if torque { f.torque } else { 0.0 })
     }
 
     /// The equations of motion of the horizontal plane (physics.md section 2): ẋ, ẏ, ψ̇, u̇,
@@ -466,21 +481,21 @@ impl Model {
     #[inline]
     pub fn rhs(&self, y: &State, c: &Controls, dy: &mut State) {
         let k = Kinematics::of(y, self.l);
-        if k.speed > 0.0 && self.is_single_screw(c) {
-            self.plane_motion(y, self.single_screw_forces(y, k, c.helm.as_ref()), k.speed, dy);
+        // the shaft equation needs the propeller's torque (a free shaft, not a set rps or ramp)
+        let torque = !self.engine.is_constant_rps() && !c.telegraph;
+        let shaft = |q: f64| if torque { self.engine.n_dot(&c.engine, y[IN], q) } else { c.n_rate };
+        if k.speed > 0.0 && self.is_single_screw() {
+            let (total, q) = self.single_screw_forces(y, &c.wind, torque, k, c.helm.as_ref());
+            self.plane_motion(y, total, k.speed, dy);
             dy[IDELTA] = c.delta_rate;
-            dy[IN] = c.n_rate;
+            dy[IN] = shaft(q);
             (dy[IP], dy[IPHI], dy[IINT]) = (0.0, 0.0, 0.0);
             return;
         }
-        let f = self.forces_with(y, &c.wind, !self.engine.is_constant_rps() && !c.telegraph, k, c.helm.as_ref());
+        let f = self.forces_with(y, &c.wind, torque, k, c.helm.as_ref());
         self.plane_motion(y, f.total, k.speed, dy);
         dy[IDELTA] = c.delta_rate;
-        dy[IN] = if self.engine.is_constant_rps() || c.telegraph {
-            c.n_rate
-        } else {
-            self.engine.n_dot(&c.engine, y[IN], f.shaft_torque)
-        };
+        dy[IN] = shaft(f.shaft_torque);
         match &self.roll {
             Some(rl) => {
                 let k = rl.hull_moment(y[IP], y[IPHI], f.hull.1) + f.roll_rudder + f.roll_wind;
@@ -652,10 +667,11 @@ mod tests {
     use super::*;
 
     /// The single-screw sum is the general one to the bit: on every bundled ship and loading
-    /// condition it applies to (and on every ship with its propellers and rudders cut to the
-    /// first of each), at states ahead, astern, at large drift and yaw, with the shaft ahead,
-    /// stopped and astern, the helm moving and holding, the right-hand side equals the general
-    /// force sum's.
+    /// condition it applies to, and on every ship cut to its first propeller and rudder (with
+    /// its wind model and engine, and again in still air at constant rps), at states ahead,
+    /// astern, at large drift and yaw, with the shaft ahead, stopped and astern, the helm
+    /// moving and holding, in calm air and in a wind, the right-hand side equals the one built
+    /// on the general force sum.
     #[test]
     fn the_single_screw_sum_is_the_general_one() {
         let mut compared = 0;
@@ -667,35 +683,46 @@ mod tests {
                 cut.rudders.truncate(1);
                 cut.rudders[0].behind = Some(0);
                 cut.appendages.clear();
-                (cut.roll, cut.wind, cut.crossflow, cut.beyond_range) = (None, None, None, None);
-                cut.engine = Engine::ConstantRps;
+                (cut.roll, cut.crossflow, cut.beyond_range) = (None, None, None);
+                let mut calm = cut.clone();
+                (calm.wind, calm.engine) = (None, Engine::ConstantRps);
                 let n0 = a.equilibrium_rps.unwrap_or(1.0);
-                for m in [&full, &cut] {
-                    let c = Controls::default();
-                    if !m.is_single_screw(&c) {
+                for m in [&full, &cut, &calm] {
+                    if !m.is_single_screw() {
                         continue;
                     }
                     let l_u = m.l / a.speed;
-                    for (i, &(u, v, r)) in
-                        [(1.0, 0.0, 0.0), (0.8, -0.3, 0.5), (0.4, 0.35, -0.9), (-0.3, 0.1, 0.2), (0.05, -0.6, 1.5)]
-                            .iter()
-                            .enumerate()
-                    {
+                    let engine = m.setpoint(a.speed, n0);
+                    let states =
+                        [(1.0, 0.0, 0.0), (0.8, -0.3, 0.5), (0.4, 0.35, -0.9), (-0.3, 0.1, 0.2), (0.05, -0.6, 1.5)];
+                    for (i, &(u, v, r)) in states.iter().enumerate() {
                         for n in [n0, 0.3 * n0, 0.0, -0.7 * n0] {
                             for delta in [0.0f64, 0.6, -0.35] {
                                 let mut y = m.straight(u * a.speed, n);
                                 (y[IV], y[IR], y[IDELTA], y[IPSI]) = (v * a.speed, r / l_u, delta, 0.7 * i as f64);
                                 for helm in [None, Some(Helm::new(delta)), Some(Helm::new(delta + 0.1))] {
-                                    let c = Controls { delta_rate: 0.05, n_rate: -0.1, helm, ..Controls::default() };
-                                    let mut fast = [0.0; N_STATE];
-                                    m.rhs(&y, &c, &mut fast);
-                                    let k = Kinematics::of(&y, m.l);
-                                    let f = m.forces_with(&y, &c.wind, false, k, c.helm.as_ref());
-                                    let mut general = [0.0; N_STATE];
-                                    m.plane_motion(&y, f.total, k.speed, &mut general);
-                                    (general[IDELTA], general[IN]) = (c.delta_rate, c.n_rate);
-                                    assert_eq!(fast, general, "{id} {:?} at {y:?}", s.condition);
-                                    compared += 1;
+                                    for (wind, telegraph) in [(0.0, false), (2.0 * a.speed, false), (0.0, true)] {
+                                        let c = Controls {
+                                            delta_rate: 0.05,
+                                            n_rate: -0.1,
+                                            engine,
+                                            telegraph,
+                                            wind: TrueWind { speed: wind, from: 0.4 },
+                                            helm,
+                                        };
+                                        let mut fast = [0.0; N_STATE];
+                                        m.rhs(&y, &c, &mut fast);
+                                        let k = Kinematics::of(&y, m.l);
+                                        let torque = !m.engine.is_constant_rps() && !telegraph;
+                                        let f = m.forces_with(&y, &c.wind, torque, k, c.helm.as_ref());
+                                        let mut general = [0.0; N_STATE];
+                                        m.plane_motion(&y, f.total, k.speed, &mut general);
+                                        general[IDELTA] = c.delta_rate;
+                                        general[IN] =
+                                            if torque { m.engine.n_dot(&engine, n, f.shaft_torque) } else { c.n_rate };
+                                        assert_eq!(fast, general, "{id} {:?} at {y:?}, {c:?}", s.condition);
+                                        compared += 1;
+                                    }
                                 }
                             }
                         }
@@ -703,7 +730,7 @@ mod tests {
                 }
             }
         }
-        assert!(compared > 3000, "{compared} states compared");
+        assert!(compared > 30_000, "{compared} states compared");
     }
 
     /// The equilibrium rps is exactly what plain bisection on the same bracket gives, for
