@@ -418,15 +418,16 @@ impl Model {
     /// in the same order (so the same numbers to the bit,
     /// `tests::the_single_screw_sum_is_the_general_one`), without the general sum's loops,
     /// empty terms and component record.
+    /// `TORQUE` a constant, so a shaft at set rps compiles without the torque's terms.
     #[inline]
-    fn single_screw_forces(
+    fn single_screw_forces<const TORQUE: bool>(
         &self,
         y: &State,
         tw: &TrueWind,
-        torque: bool,
         k: Kinematics,
         helm: Option<&Helm>,
     ) -> ((f64, f64, f64), f64) {
+        let torque = TORQUE;
         let (u, v, r, delta, n) = (y[IU], y[IV], y[IR], y[IDELTA], y[IN]);
         let Kinematics { u2, speed, beta, sin_beta, r_dash } = k;
         let hull = self.hull.forces_at(self.rho, self.l, self.d, u2, -sin_beta, r_dash, y[IPHI]);
@@ -442,15 +443,16 @@ impl Model {
         };
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
         let rud = self.rudders[0].forces_at(&motion, helm, Some((p, &f)));
-        let wind = match &self.wind {
-            Some(w) => w.forces(tw, y[IPSI], u, v),
-            None => (0.0, 0.0, 0.0),
+        let total =
+            (hull.0 + f.thrust + rud.x, hull.1 + f.side + rud.y, hull.2 + (p.x * f.side - p.y * f.thrust) + rud.n);
+        // the air's forces last, as in the general sum (there after the appendages' zeros)
+        let total = match &self.wind {
+            Some(w) => {
+                let wind = w.forces(tw, y[IPSI], u, v);
+                (total.0 + wind.0, total.1 + wind.1, total.2 + wind.2)
+            }
+            None => total,
         };
-        let total = (
-            hull.0 + f.thrust + rud.x + wind.0,
-            hull.1 + f.side + rud.y + wind.1,
-            hull.2 + (p.x * f.side - p.y * f.thrust) + rud.n + wind.2,
-        );
         (total, if torque { f.torque } else { 0.0 })
     }
 
@@ -485,7 +487,11 @@ impl Model {
         let torque = !self.engine.is_constant_rps() && !c.telegraph;
         let shaft = |q: f64| if torque { self.engine.n_dot(&c.engine, y[IN], q) } else { c.n_rate };
         if k.speed > 0.0 && self.is_single_screw() {
-            let (total, q) = self.single_screw_forces(y, &c.wind, torque, k, c.helm.as_ref());
+            let (total, q) = if torque {
+                self.single_screw_forces::<true>(y, &c.wind, k, c.helm.as_ref())
+            } else {
+                self.single_screw_forces::<false>(y, &c.wind, k, c.helm.as_ref())
+            };
             self.plane_motion(y, total, k.speed, dy);
             dy[IDELTA] = c.delta_rate;
             dy[IN] = shaft(q);
