@@ -345,14 +345,8 @@ impl Model {
         }
 
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
-        let moving;
-        let helm = match helm {
-            Some(h) if h.delta == delta => h,
-            _ => {
-                moving = Helm::new(delta);
-                &moving
-            }
-        };
+        let mut moving = None;
+        let helm = Helm::at(helm, delta, &mut moving);
         let mut rud = (0.0, 0.0, 0.0);
         let mut k_r = 0.0;
         for rd in &self.rudders {
@@ -433,14 +427,8 @@ impl Model {
         let hull = self.hull.forces_at(self.rho, self.l, self.d, u2, -sin_beta, r_dash, y[IPHI]);
         let p = &self.propellers[0];
         let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, torque);
-        let moving;
-        let helm = match helm {
-            Some(h) if h.delta == delta => h,
-            _ => {
-                moving = Helm::new(delta);
-                &moving
-            }
-        };
+        let mut moving = None;
+        let helm = Helm::at(helm, delta, &mut moving);
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
         let rud = self.rudders[0].forces_at(&motion, helm, Some((p, &f)));
         let total =

@@ -137,6 +137,17 @@ impl Helm {
         Helm { delta, sin, cos }
     }
 
+    /// The helm at angle `delta`: `held` when it is at that angle (a segment's constant helm,
+    /// its sine and cosine known), else a new one in `slot`. By reference: a copy of it was
+    /// read back as one 16-byte load across two stores, which the processor cannot forward.
+    #[inline]
+    pub fn at<'a>(held: Option<&'a Helm>, delta: f64, slot: &'a mut Option<Helm>) -> &'a Helm {
+        match held {
+            Some(h) if h.delta == delta => h,
+            _ => slot.insert(Helm::new(delta)),
+        }
+    }
+
     /// The helm for a segment's [`crate::model::Controls::helm`]: known only while it does not
     /// move (`delta_rate` 0).
     #[inline]
