@@ -408,11 +408,12 @@ impl Model {
     }
 
     /// X, Y, N of [`Model::forces_with`] for the configuration of [`Model::is_single_screw`],
-    /// with U > 0, and the shaft torque when `torque`: the same terms from the same functions
+    /// with U > 0, and the shaft torque when `TORQUE`: the same terms from the same functions
     /// in the same order (so the same numbers to the bit,
     /// `tests::the_single_screw_sum_is_the_general_one`), without the general sum's loops,
     /// empty terms and component record.
-    /// `TORQUE` a constant, so a shaft at set rps compiles without the torque's terms.
+    ///
+    /// `TORQUE` is a constant, so a shaft at set rps compiles without the torque's terms.
     #[inline]
     fn single_screw_forces<const TORQUE: bool>(
         &self,
@@ -724,6 +725,7 @@ mod tests {
                 }
             }
         }
+        eprintln!("{compared} states compared");
         assert!(compared > 30_000, "{compared} states compared");
     }
 
