@@ -43,7 +43,7 @@ fn rhs_and_stepper_do_not_allocate() {
         &mut t,
         &mut y,
         1.5,
-        &|_t, s: &[f64; N]| [s[2] - 0.05, s[5]],
+        &|_t, s: &[f64; N]| [s[steerage::model::dynamics::IPSI] - 0.005, s[steerage::model::dynamics::IR]],
         &mut |_, _, _| Ok::<(), ()>(()),
     );
     let after = ALLOCS.load(Ordering::SeqCst);

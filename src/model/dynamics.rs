@@ -29,7 +29,7 @@ pub const N_STATE: usize = 12;
 /// State vector: x0 (north, m), y0 (east, m), u, v_m (m/s), ψ (rad), r (rad/s),
 /// δ (rad, + starboard), n (rps), s (distance run along the track, m), p (roll rate, rad/s),
 /// φ (heel, rad, + starboard down), ∫Δψ dt (the autopilot's integral, rad·s). u and v_m share
-/// an aligned pair: the integrator's paired stores of a stage forward straight into the
+/// an even-indexed pair: the integrator's paired stores of a stage forward straight into the
 /// right-hand side's paired read of them (physics.md §1.4).
 pub type State = [f64; N_STATE];
 pub const IX: usize = 0;
@@ -409,9 +409,9 @@ impl Model {
 
     /// X, Y, N of [`Model::forces_with`] for the configuration of [`Model::is_single_screw`],
     /// with U > 0, and the shaft torque when `TORQUE`: the same terms from the same functions
-    /// in the same order (so the same numbers to the bit,
-    /// `tests::the_single_screw_sum_is_the_general_one`), without the general sum's loops,
-    /// empty terms and component record.
+    /// in the same order (so the same numbers to the bit but for the sign of a zero, which the
+    /// general sum's added zeros make +0: `tests::the_single_screw_sum_is_the_general_one`),
+    /// without the general sum's loops, empty terms and component record.
     ///
     /// `TORQUE` is a constant, so a shaft at set rps compiles without the torque's terms.
     #[inline]
@@ -661,7 +661,7 @@ fn illinois(g: &impl Fn(f64) -> f64, (mut a, mut ga): (f64, f64), (mut b, mut gb
 mod tests {
     use super::*;
 
-    /// The single-screw sum is the general one to the bit: on every bundled ship and loading
+    /// The single-screw sum is the general one to the bit (±0 aside): on every bundled ship and loading
     /// condition it applies to, and on every ship cut to its first propeller and rudder (with
     /// its wind model and engine, and again in still air at constant rps), at states ahead,
     /// astern, at large drift and yaw, with the shaft ahead, stopped and astern, the helm

@@ -241,14 +241,17 @@ impl Rudder {
                         } else {
                             // ε²[η a² + (1 − η) u_P²], a = u_P + κ(J − u_P), J the jet speed,
                             // expanded in J: its square J² has no root, so the root is the
-                            // last step but one (A + B J)
+                            // last step but one (A + B J). Astern (u_P < 0) B J cancels A, and
+                            // where a is 0 (η = 1, κ = 1/2, no thrust) the rounding may leave
+                            // A + B J a few ulps below 0, where u_R² is 0
                             let eta = (p.diameter / self.span).min(1.0);
                             let (jet2, up2) = (pf.jet_speed_sq(), u_p * u_p);
                             let e2 = epsilon * epsilon;
                             let k1 = 1.0 - kappa;
                             let a0 = e2 * (eta * (k1 * k1 * up2 + kappa * kappa * jet2) + (1.0 - eta) * up2);
                             let b0 = e2 * (2.0 * eta * kappa * k1) * u_p;
-                            a0 + b0 * jet2.sqrt()
+                            let sq = a0 + b0 * jet2.sqrt();
+                            if sq < 0.0 { 0.0 } else { sq }
                         };
                         (sq.sqrt() * u_p.signum(), sq)
                     }
@@ -396,6 +399,42 @@ mod tests {
             rate: 15.68f64.to_radians(),
             nozzle_thrust_fraction: 0.0,
             nozzle_table: None,
+        }
+    }
+
+    /// The inflow expanded in the jet speed is the direct ε²[η a² + (1 − η) u_P²] (to a few
+    /// ulps of its terms), ahead and astern, and never below 0: astern with η = 1, κ = 1/2 and
+    /// no thrust, a = u_P + κ(J − u_P) is 0, where the expansion's rounding fell a few ulps
+    /// below 0 and made √ of it NaN before it was held at 0.
+    #[test]
+    fn mmg2015_inflow_expanded_is_the_direct_one() {
+        let p = prop(None);
+        let m = Motion { rho: 1025.0, l: 7.0, u: -0.4, speed: 0.4, beta: 0.0, sin_beta: 0.0, r_dash: 0.0, n: 0.0 };
+        let helm = Helm::new(0.3);
+        for span in [0.345, 0.216, 0.2] {
+            for kappa in [0.5, 0.3, 1.2] {
+                let mut r = l7();
+                r.span = span;
+                r.inflow = Inflow::Mmg2015 { epsilon: 1.09, kappa };
+                // a dense sweep astern (where a = 0 at η = 1, κ = 1/2 and no thrust), a few ahead
+                let astern = (1..=400).map(|i| -0.0037 * i as f64);
+                for u_p in astern.chain([0.0, 0.2, 0.7035]) {
+                    for kt_n2d2 in [-0.05, 0.0, 0.04, 1.3] {
+                        let pf = PropellerFlow { one_minus_wp: 0.6, u_p, kt_n2d2, thrust: 0.0, torque: 0.0, side: 0.0 };
+                        let f = r.forces_at(&m, &helm, Some((&p, &pf)));
+                        let eta = (p.diameter / span).min(1.0);
+                        let a = u_p + kappa * (pf.jet_speed() - u_p);
+                        let direct = 1.09f64.powi(2) * (eta * a * a + (1.0 - eta) * u_p * u_p);
+                        let u_r2 = f.u_r * f.u_r; // U_R² = u_R² + v_R², v_R = 0 here
+                        assert!(
+                            f.x.is_finite() && f.y.is_finite() && f.n.is_finite(),
+                            "{span} {kappa} {u_p} {kt_n2d2}"
+                        );
+                        let scale = 1.09f64.powi(2) * (u_p * u_p + pf.jet_speed_sq());
+                        assert!((u_r2 - direct).abs() <= 1e-14 * scale.max(1e-300), "{u_r2} vs {direct}");
+                    }
+                }
+            }
         }
     }
 
