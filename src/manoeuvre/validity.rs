@@ -12,40 +12,36 @@ pub(crate) fn check_validity(y: &State, u0: f64, l: f64, stopping: bool) -> Resu
         return Err(Invalid::Diverged);
     }
     let speed = (y[IU] * y[IU] + y[IV] * y[IV]).sqrt();
+    // a stop ends at sternway, any other run at a standstill
     if stopping {
         if y[IU] < -0.05 * u0 {
             return Err(Invalid::Sternway);
         }
-        // r′ = rL/U grows without bound as a stopping ship's U falls, so the stop is held to
-        // its yaw rate in the approach's units, rL/U0, and to its speed: a stop that spins or
-        // runs away has left the model (the bundled ships' stops reach |r|L/U0 ≤ 0.052)
-        if speed > 3.0 * u0 {
-            return Err(Invalid::SpeedHigh { speed });
-        }
-        let r_u0 = y[IR] * l / u0;
-        if r_u0.abs() > MAX_R_DASH {
-            return Err(Invalid::StopSpin { r_l_over_u0: r_u0.abs() });
-        }
-        if y[IPHI].abs() > MAX_HEEL_DEG.to_radians() {
-            return Err(Invalid::Capsize { heel_deg: y[IPHI].to_degrees() });
-        }
-        return Ok(());
-    }
-    if speed < 0.01 * u0 {
+    } else if speed < 0.01 * u0 {
         return Err(Invalid::SpeedLow { speed });
     }
     if speed > 3.0 * u0 {
         return Err(Invalid::SpeedHigh { speed });
     }
-    if y[IU] <= 0.0 {
+    if stopping {
+        // r′ = rL/U grows without bound as a stopping ship's U falls, so the stop is held to
+        // its yaw rate in the approach's units, rL/U0 (the bundled ships' stops reach
+        // |r|L/U0 ≤ 0.052)
+        let r_u0 = y[IR] * l / u0;
+        if r_u0.abs() > MAX_R_DASH {
+            return Err(Invalid::StopSpin { r_l_over_u0: r_u0.abs() });
+        }
+    } else if y[IU] <= 0.0 {
         return Err(Invalid::Sideways);
     }
     if y[IPHI].abs() > MAX_HEEL_DEG.to_radians() {
         return Err(Invalid::Capsize { heel_deg: y[IPHI].to_degrees() });
     }
-    let r_dash = y[IR] * l / speed;
-    if r_dash.abs() > MAX_R_DASH {
-        return Err(Invalid::YawRate { r_dash: r_dash.abs() });
+    if !stopping {
+        let r_dash = y[IR] * l / speed;
+        if r_dash.abs() > MAX_R_DASH {
+            return Err(Invalid::YawRate { r_dash: r_dash.abs() });
+        }
     }
     Ok(())
 }

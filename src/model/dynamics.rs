@@ -422,12 +422,11 @@ impl Model {
         k: Kinematics,
         helm: Option<&Helm>,
     ) -> ((f64, f64, f64), f64) {
-        let torque = TORQUE;
         let (u, v, r, delta, n) = (y[IU], y[IV], y[IR], y[IDELTA], y[IN]);
         let Kinematics { u2, speed, beta, sin_beta, r_dash } = k;
         let hull = self.hull.forces_at(self.rho, self.l, self.d, u2, -sin_beta, r_dash, y[IPHI]);
         let p = &self.propellers[0];
-        let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, torque);
+        let f = p.flow_with(self.rho, self.l, u - r * p.y, (beta, sin_beta), r_dash, n, TORQUE);
         let mut moving = None;
         let helm = Helm::at(helm, delta, &mut moving);
         let motion = Motion { rho: self.rho, l: self.l, u, speed, beta, sin_beta, r_dash, n };
@@ -442,7 +441,7 @@ impl Model {
             }
             None => total,
         };
-        (total, if torque { f.torque } else { 0.0 })
+        (total, if TORQUE { f.torque } else { 0.0 })
     }
 
     /// The equations of motion of the horizontal plane (physics.md section 2): ẋ, ẏ, ψ̇, u̇,
